@@ -1,66 +1,80 @@
 /**
- * The flock as one `InstancedMesh`: a slim triangle (2D) or a cone (3D) per boid. Its instance
- * matrices are not computed here: the worker writes them (`boid-matrices.ts`) into a buffer it
- * transfers, and the mesh takes that array as its own — the page only uploads it.
+ * The flock as one mesh: a slim triangle (2D) or a cone (3D) per boid, all in one ordinary draw
+ * (`boid-shape.ts` says why not an instanced one). Its vertices are not computed here: the worker
+ * writes them into a buffer it transfers, and the mesh takes that array as its own — the page
+ * only uploads it. The triangle index is the shape's, repeated once a boid, and built only when
+ * the count or the dimension changes.
  *
  * @module
  */
 
-import { BufferAttribute, BufferGeometry, Color, ConeGeometry, DynamicDrawUsage, InstancedMesh, MeshBasicMaterial, MeshStandardMaterial, type Scene } from 'three';
+import { BufferAttribute, BufferGeometry, Color, DynamicDrawUsage, Mesh, MeshBasicMaterial, MeshStandardMaterial, type Scene } from 'three';
+import { boidShape } from './boid-shape.ts';
 
 export class BoidMesh {
-  private mesh: InstancedMesh | null = null;
+  private mesh: Mesh<BufferGeometry, MeshBasicMaterial | MeshStandardMaterial> | null = null;
+  private boids = 0;
   private dimensions = 0;
+  private drawn = 0;
 
   constructor(
     private readonly scene: Scene,
     private readonly color: string,
   ) {}
 
-  /** Number of boid instances drawn. */
+  /** Number of boids drawn. */
   get count(): number {
-    return this.mesh?.count ?? 0;
+    return this.drawn;
   }
 
-  /** Draws `count` boids whose matrices are `matrices` (16 numbers each; none without them). */
-  show(matrices: Float32Array | null, count: number, dimensions: 2 | 3): void {
-    if (!matrices || count === 0) {
-      if (this.mesh) this.mesh.count = 0;
+  /** The mesh the flock is drawn with (tests), or null before the first snapshot. */
+  get object(): Mesh | null {
+    return this.mesh;
+  }
+
+  /** Draws `count` boids whose world-space vertices are `vertices` (`boid-shape.ts`; none without them). */
+  show(vertices: Float32Array | null, count: number, dimensions: 2 | 3): void {
+    if (!vertices || count === 0) {
+      this.drawn = 0;
+      if (this.mesh) this.mesh.visible = false;
       return;
     }
     const mesh = this.ensure(count, dimensions);
     // Take the snapshot's array as the attribute's own: same length, so the GPU buffer stays and only its contents upload.
-    mesh.instanceMatrix.array = matrices;
-    mesh.instanceMatrix.clearUpdateRanges();
-    mesh.instanceMatrix.needsUpdate = true;
-    mesh.count = count;
+    const position = mesh.geometry.getAttribute('position') as BufferAttribute;
+    position.array = vertices;
+    position.clearUpdateRanges();
+    position.needsUpdate = true;
+    mesh.visible = true;
+    this.drawn = count;
   }
 
-  private ensure(n: number, dimensions: number): InstancedMesh {
-    if (this.mesh && this.mesh.instanceMatrix.count === n && this.dimensions === dimensions) return this.mesh;
+  private ensure(n: number, dimensions: 2 | 3): Mesh<BufferGeometry, MeshBasicMaterial | MeshStandardMaterial> {
+    if (this.mesh && this.boids === n && this.dimensions === dimensions) return this.mesh;
     if (this.mesh) {
       this.scene.remove(this.mesh);
       this.mesh.geometry.dispose();
-      (this.mesh.material as MeshBasicMaterial).dispose();
-      this.mesh.dispose();
+      this.mesh.material.dispose();
     }
+    const shape = boidShape(dimensions);
+    const perBoid = shape.vertices.length / 3;
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(new Float32Array(shape.vertices.length * n), 3).setUsage(DynamicDrawUsage));
+    const tris = shape.triangles;
+    const index = perBoid * n > 65535 ? new Uint32Array(tris.length * n) : new Uint16Array(tris.length * n);
+    for (let i = 0; i < n; i++) for (let k = 0; k < tris.length; k++) index[i * tris.length + k] = i * perBoid + tris[k]!;
+    geometry.setIndex(new BufferAttribute(index, 1));
     const color = new Color(this.color);
-    const geometry = dimensions === 3 ? new ConeGeometry(0.45, 1.6, 6).rotateZ(-Math.PI / 2) : triangle();
+    // Flat shading takes each face's normal from screen-space derivatives, so the cone needs no normals.
     const material = dimensions === 3 ? new MeshStandardMaterial({ color, flatShading: true }) : new MeshBasicMaterial({ color, depthTest: false, transparent: true, opacity: 0.9 });
-    const mesh = new InstancedMesh(geometry, material, n);
-    mesh.instanceMatrix.setUsage(DynamicDrawUsage);
+    const mesh = new Mesh(geometry, material);
+    mesh.name = 'flock';
     mesh.frustumCulled = false;
     mesh.renderOrder = 5;
     this.scene.add(mesh);
     this.mesh = mesh;
+    this.boids = n;
     this.dimensions = dimensions;
     return mesh;
   }
-}
-
-/** A boid in 2D: a slim triangle pointing along +x, one unit long. */
-function triangle(): BufferGeometry {
-  const g = new BufferGeometry();
-  g.setAttribute('position', new BufferAttribute(new Float32Array([0.9, 0, 0, -0.6, 0.42, 0, -0.6, -0.42, 0]), 3));
-  return g;
 }

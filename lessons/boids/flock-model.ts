@@ -2,8 +2,8 @@
  * The flock as the simulation service runs it, in a worker (`flock.worker.ts`) or on the page
  * when no worker can start: a {@link Flock} built from the lesson's settings, stepped in fixed
  * steps, sampled for the plots, and written out as a snapshot the page only has to upload —
- * instance matrices, then positions and velocities (for picking and for the selected boid's
- * drawing), all `Float32`.
+ * every boid's shape in world coordinates (`boid-shape.ts`), then positions and velocities (for
+ * picking and for the selected boid's drawing), all `Float32`.
  *
  * Pure (no DOM, no three.js): tested in Node.
  *
@@ -12,7 +12,7 @@
 
 import { Flock, type BoidInspection, type FlockOptions } from '../../src/math/flocking/boids.ts';
 import type { SimulationModel } from '../../src/ui/simulation-service.ts';
-import { writeBoidMatrices } from './boid-matrices.ts';
+import { boidFloats, writeBoidVertices } from './boid-shape.ts';
 import { presets } from './scenarios.ts';
 
 /** The fixed step of the flock, in seconds (the Step button advances by one). */
@@ -47,8 +47,9 @@ export interface FlockExtra {
 }
 
 /** Where each part of a flock snapshot starts, in floats. */
-export function flockLayout(count: number, dimensions: 2 | 3): { matrices: number; positions: number; velocities: number; length: number } {
-  return { matrices: 0, positions: 16 * count, velocities: 16 * count + dimensions * count, length: (16 + 2 * dimensions) * count };
+export function flockLayout(count: number, dimensions: 2 | 3): { vertices: number; positions: number; velocities: number; length: number } {
+  const shapes = boidFloats(dimensions) * count;
+  return { vertices: 0, positions: shapes, velocities: shapes + dimensions * count, length: shapes + 2 * dimensions * count };
 }
 
 export class FlockModel implements SimulationModel<FlockConfig, FlockOptions, FlockExtra> {
@@ -101,7 +102,7 @@ export class FlockModel implements SimulationModel<FlockConfig, FlockOptions, Fl
     if (!flock) return { count: 0, dimensions: 2, selected: -1, inspection: null, sample: null };
     const d = flock.dimensions;
     const layout = flockLayout(flock.count, d);
-    writeBoidMatrices(out, flock.positions, flock.velocities, flock.count, d, d === 3 ? 0.9 : 1);
+    writeBoidVertices(out, flock.positions, flock.velocities, flock.count, d, d === 3 ? 0.9 : 1);
     out.set(flock.positions, layout.positions);
     out.set(flock.velocities, layout.velocities);
     const selected = this.selected >= 0 && this.selected < flock.count ? this.selected : -1;

@@ -19,8 +19,8 @@ export interface FlockView {
   readonly size: readonly number[];
   readonly wrap: boolean;
   readonly maxAcceleration: number;
-  /** Instance matrices, 16 numbers a boid. */
-  readonly matrices: Float32Array;
+  /** Every boid's shape in world coordinates (`boid-shape.ts`), ready to upload. */
+  readonly vertices: Float32Array;
   readonly positions: Float32Array;
   readonly velocities: Float32Array;
 }
@@ -37,7 +37,7 @@ export function flockView(snapshot: Snapshot<FlockExtra>, options: ResolvedFlock
     size: options.size,
     wrap: options.bounds === 'wrap',
     maxAcceleration: options.maxAcceleration,
-    matrices: data.subarray(layout.matrices, layout.positions),
+    vertices: data.subarray(layout.vertices, layout.positions),
     positions: data.subarray(layout.positions, layout.velocities),
     velocities: data.subarray(layout.velocities, layout.length),
   };

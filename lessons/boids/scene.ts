@@ -1,7 +1,7 @@
 /**
- * The boids figure: a 2D (Figure2D) or 3D (Figure3D) view of the flock, every boid one
- * instance of an `InstancedMesh` whose matrices arrive ready-made from the worker that flies the
- * flock (`flock-model.ts`) — the page swaps them in and uploads them; obstacles, the goal, and
+ * The boids figure: a 2D (Figure2D) or 3D (Figure3D) view of the flock, the whole flock one
+ * mesh whose vertices arrive ready-made from the worker that flies the flock (`flock-model.ts`,
+ * `boid-shape.ts`) — the page swaps them in and uploads them; obstacles, the goal, and
  * for the selected boid its neighbourhood and urge vectors (Fig 16.28, left: line thickness
  * shows importance, here the urge's rank in the priority order). On the torus, what the
  * selected boid sees through an edge is drawn where the torus puts it (`torus.ts`).
@@ -84,8 +84,8 @@ export class BoidsScene extends FigureController<Figure2D | Figure3D> {
     super.hostUpdated();
   }
 
-  /** Number of boid instances drawn (tests). */
-  get instanceCount(): number {
+  /** Number of boids drawn (tests). */
+  get boidCount(): number {
     return this.boids?.count ?? 0;
   }
 
@@ -232,12 +232,12 @@ export class BoidsScene extends FigureController<Figure2D | Figure3D> {
     this.drawFlock();
   }
 
-  /** Swaps in the snapshot's instance matrices and redraws the selected boid's perception. */
+  /** Swaps in the snapshot's boid shapes and redraws the selected boid's perception. */
   private drawFlock(): void {
     const figure = this.figure;
     if (!figure || !this.parts || !this.boids) return;
     const flock = this.host.flock;
-    this.boids.show(flock?.matrices ?? null, flock?.count ?? 0, flock?.dimensions ?? 2);
+    this.boids.show(flock?.vertices ?? null, flock?.count ?? 0, flock?.dimensions ?? 2);
     this.drawSelection();
     figure.invalidate();
   }

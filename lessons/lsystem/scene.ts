@@ -26,8 +26,8 @@ import type { View } from './state.ts';
 
 
 const LEAF = '#5fa83a';
-/** Chunks turned into drawing objects per frame (each about 3 MB to upload: a million segments in four frames). */
-const CHUNKS_PER_FRAME = 4;
+/** Chunks turned into drawing objects per frame (each about 3 MB to upload: a million segments in eight frames; 12 MB in one frame made the page wait 0.1 s for software WebGL to take it). */
+const CHUNKS_PER_FRAME = 2;
 
 /** What the scene reads from the lesson element. */
 export interface LsystemView extends FigureHost {
@@ -78,11 +78,13 @@ class ChunkLines extends LineSegments2 {
 }
 
 /**
- * Above this many segments the drawing uses hairlines: native `LineSegments`. They cost two
- * vertices a segment instead of an instanced quad, which keeps million-segment drawings quick
- * even on software rendering.
+ * Above this many segments the drawing uses hairlines: native `LineSegments`, without
+ * multisampling. They cost two vertices a segment instead of an instanced quad: on software
+ * WebGL (SwiftShader) an instanced fat line costs about 15 µs a segment (10,000: 150 ms a
+ * frame; 40,000: 0.65 s — measured side by side, issue 21), so past a few thousand segments,
+ * where one segment is no longer followed by eye, the fat lines would stall the page.
  */
-export const HAIRLINE_SEGMENTS = 40_000;
+export const HAIRLINE_SEGMENTS = 4_000;
 
 /** A chunk of segments as hairlines, over the chunk's own arrays. */
 class ChunkHairlines extends LineSegments {
@@ -103,6 +105,11 @@ class ChunkHairlines extends LineSegments {
 
 type ChunkObject = ChunkLines | ChunkHairlines;
 
+/** Whether a drawing is drawn in hairlines. */
+function isHairline(summary: DrawingSummary): boolean {
+  return summary.segmentCount > HAIRLINE_SEGMENTS;
+}
+
 export class LsystemScene extends FigureController<Figure2D | Figure3D> {
   /** The view the figure was made for (a new view needs a new figure). */
   private kind: View | null = null;
@@ -121,6 +128,8 @@ export class LsystemScene extends FigureController<Figure2D | Figure3D> {
   private stopFeeding: (() => void) | null = null;
   private revealed = 1;
   private fitDone = false;
+  /** Whether the figure was made for hairlines (no multisampling), or for fat lines (multisampled edges). */
+  private hairlineFigure = false;
 
   constructor(protected override readonly host: LsystemView) {
     super(host);
@@ -156,6 +165,11 @@ export class LsystemScene extends FigureController<Figure2D | Figure3D> {
     this.expected = chunks;
     this.revealed = 1;
     this.fitDone = false;
+    // Hairlines are drawn without multisampling (see createFigure): crossing the threshold makes the figure anew.
+    if (this.figure && this.hairlineFigure !== isHairline(summary)) {
+      this.hostDisconnected();
+      this.hostUpdated();
+    }
     // The old drawing stays until the first chunk of the new one is ready to take its place.
     if (chunks === 0) this.clearObjects();
     this.setLeaves();
@@ -192,9 +206,13 @@ export class LsystemScene extends FigureController<Figure2D | Figure3D> {
 
   protected createFigure(): Figure2D | Figure3D {
     const label = 'The turtle’s drawing of the derived word';
+    // A big drawing's hairlines cost four times as much a frame multisampled on software WebGL (a
+    // million: 1.5 s against 0.4 s), and fat lines need the multisampling for smooth edges.
+    this.hairlineFigure = !!this.summary && isHairline(this.summary);
+    const multisample = !this.hairlineFigure;
     return this.host.view === '3d'
-      ? new Figure3D({ label: `${label}, in 3D: drag or use the arrow keys to turn it`, position: [6, 4, 8], fov: 38 })
-      : new Figure2D({ label, bounds: [-2, -1, 2, 4] });
+      ? new Figure3D({ label: `${label}, in 3D: drag or use the arrow keys to turn it`, position: [6, 4, 8], fov: 38, multisample })
+      : new Figure2D({ label, bounds: [-2, -1, 2, 4], multisample });
   }
 
   protected setUp(figure: Figure2D | Figure3D): void {
@@ -254,11 +272,11 @@ export class LsystemScene extends FigureController<Figure2D | Figure3D> {
     if (!figure || !summary) return;
     if (chunk.offset === 0) this.clearObjects(); // the new drawing takes the old one's place
     const n = summary.segmentCount;
-    const thin = n > HAIRLINE_SEGMENTS;
+    const thin = isHairline(summary);
     const object: ChunkObject = thin ? new ChunkHairlines(chunk, this.thinMaterial!) : new ChunkLines(chunk, this.fatMaterial!);
     if (object instanceof ChunkLines) {
       // Thick lines while a drawing is small enough to read symbol by symbol.
-      object.widthPx = n <= 300 ? 3 : n <= 4000 ? 2 : 1.4;
+      object.widthPx = n <= 300 ? 3 : 2;
     }
     object.userData.offset = chunk.offset;
     object.userData.count = chunk.count;

@@ -65,6 +65,8 @@ export class ParticlesScene extends FigureController<Figure2D> {
       bounds: frameOf(this.host.preset),
       // The bottom margin is ground under the view buttons (28 px, 6 px from the edge): they never cover a particle's flight.
       padding: { top: 8, right: 8, left: 8, bottom: 36 },
+      // Up to 100,000 soft dots: multisampling would cost four times as much a frame on software WebGL and smooth nothing one can see.
+      multisample: false,
     });
   }
 

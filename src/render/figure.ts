@@ -38,6 +38,15 @@ export interface FigureOptions {
   label: string;
   /** The stage to draw on (defaults to the document's shared stage). */
   stage?: Stage;
+  /**
+   * Multisampled edges (MSAA; default true). A figure that draws hundreds of thousands of points
+   * or hairlines turns it off: on software WebGL (SwiftShader, a machine without a GPU) it costs
+   * about four times as much per primitive — 100,000 points 135 → 37 ms a frame, a million
+   * hairlines 1.5 → 0.4 s, measured side by side (issue 21) — while such dense drawings gain
+   * little from it. Honoured when the figure has a context of its own (the shared renderer past
+   * the stage's budget is multisampled).
+   */
+  multisample?: boolean;
 }
 
 export abstract class Figure implements StageView {
@@ -90,7 +99,7 @@ export abstract class Figure implements StageView {
     this.canvas.setAttribute('aria-label', options.label);
     Object.assign(this.canvas.style, { position: 'absolute', inset: '0', width: '100%', height: '100%', display: 'block' });
     // A context of its own if the stage's budget allows; otherwise a 2D canvas for the copies.
-    this.ownRenderer = this.stage.acquireContext(this, this.canvas);
+    this.ownRenderer = this.stage.acquireContext(this, this.canvas, { multisample: options.multisample ?? true });
     this.context2d = this.ownRenderer ? null : this.canvas.getContext('2d');
 
     this.labelRenderer = new CSS2DRenderer();

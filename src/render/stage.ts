@@ -124,13 +124,13 @@ export class Stage {
    * then draws through the shared renderer (and copies). Call before anything else takes a
    * context of `canvas`.
    */
-  acquireContext(view: StageView, canvas: HTMLCanvasElement): WebGLRenderer | null {
+  acquireContext(view: StageView, canvas: HTMLCanvasElement, { multisample = true }: { multisample?: boolean } = {}): WebGLRenderer | null {
     const existing = this.direct.get(view);
     if (existing) return existing;
     if (this.direct.size >= this.contextBudget) return null;
     let renderer: WebGLRenderer;
     try {
-      renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, premultipliedAlpha: true, preserveDrawingBuffer: this.preserveDrawingBuffer });
+      renderer = new WebGLRenderer({ canvas, antialias: multisample, alpha: true, premultipliedAlpha: true, preserveDrawingBuffer: this.preserveDrawingBuffer });
     } catch {
       return null;
     }

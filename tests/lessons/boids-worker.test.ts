@@ -7,7 +7,7 @@ import { Flock } from '../../src/math/flocking/boids.ts';
 import { MAX_BUFFERS } from '../../src/ui/simulation-service.ts';
 import { SimulationClient, type Snapshot } from '../../src/ui/simulation-client.ts';
 import { openPort } from '../../src/ui/worker-port.ts';
-import { writeBoidMatrices } from '../../lessons/boids/boid-matrices.ts';
+import { writeBoidVertices } from '../../lessons/boids/boid-shape.ts';
 import { FLOCK_STEP, flockLayout, type FlockConfig, type FlockExtra } from '../../lessons/boids/flock-model.ts';
 import type { FlockOptions } from '../../src/math/flocking/boids.ts';
 
@@ -38,9 +38,9 @@ describe('the flock off the main thread', () => {
     const layout = flockLayout(200, 2);
     expect(s.time).toBeCloseTo(12 / 30, 12);
     expect(Array.from(s.data.subarray(layout.positions, layout.velocities))).toEqual(Array.from(Float32Array.from(reference.positions)));
-    const matrices = new Float32Array(16 * 200);
-    writeBoidMatrices(matrices, reference.positions, reference.velocities, 200, 2, 1);
-    expect(Array.from(s.data.subarray(0, 16 * 200))).toEqual(Array.from(matrices));
+    const shapes = new Float32Array(layout.positions);
+    writeBoidVertices(shapes, reference.positions, reference.velocities, 200, 2, 1);
+    expect(Array.from(s.data.subarray(0, layout.positions))).toEqual(Array.from(shapes));
     c.dispose();
   });
 

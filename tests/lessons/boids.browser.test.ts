@@ -2,7 +2,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { commands, page } from 'vitest/browser';
 import '../../lessons/boids/boids.ts';
 import type { AnimaBoids } from '../../lessons/boids/boids.ts';
-import { InstancedMesh, type MeshBasicMaterial } from 'three';
+import { InstancedMesh, Mesh, type MeshBasicMaterial } from 'three';
 import { Figure2D } from '../../src/render/figure-2d.ts';
 import { Polyline } from '../../src/render/polyline.ts';
 import { $, $$, cleanup, figureCanvas, handle, inkedPixels, mount, press, settle } from '../support/harness.ts';
@@ -42,10 +42,24 @@ function sliderNamed(el: AnimaBoids, label: string): HTMLElement {
 }
 
 describe('the boids lesson renders', () => {
-  it('draws every boid as one instance of a single mesh', async () => {
+  it('draws the whole flock as one plain mesh (no instancing: software WebGL pays per instance), each boid at its position', async () => {
     const el = await lesson({ count: '800' });
     expect(el.flock!.count).toBe(800);
-    expect(el.scene.instanceCount).toBe(800);
+    expect(el.scene.boidCount).toBe(800);
+    const meshes: Mesh[] = [];
+    el.scene.figure!.scene.traverse((o) => {
+      if (o instanceof Mesh && o.name === 'flock') meshes.push(o);
+    });
+    expect(meshes).toHaveLength(1);
+    expect(meshes[0]).not.toBeInstanceOf(InstancedMesh);
+    const position = meshes[0]!.geometry.getAttribute('position');
+    expect(position.count).toBe(800 * 3);
+    expect(meshes[0]!.geometry.index!.count).toBe(800 * 3);
+    // Boid 517's tip is 0.9 ahead of its position along its velocity.
+    const { positions: p, velocities: v } = el.flock!;
+    const speed = Math.hypot(v[1034]!, v[1035]!);
+    expect(position.getX(517 * 3)).toBeCloseTo(p[1034]! + (0.9 * v[1034]!) / speed, 4);
+    expect(position.getY(517 * 3)).toBeCloseTo(p[1035]! + (0.9 * v[1035]!) / speed, 4);
     const pixels = inkedPixels(figureCanvas(el));
     expect(pixels.inked).toBeGreaterThan(pixels.total * 0.02);
     expect(pixels.colours).toBeGreaterThan(4);
@@ -54,7 +68,7 @@ describe('the boids lesson renders', () => {
   it('draws a 3D view with the same flock rules', async () => {
     const el = await lesson({ view: '3d', count: '600' });
     expect(el.flock!.dimensions).toBe(3);
-    expect(el.scene.instanceCount).toBe(600);
+    expect(el.scene.boidCount).toBe(600);
     const pixels = inkedPixels(figureCanvas(el));
     expect(pixels.inked).toBeGreaterThan(pixels.total * 0.02);
   });
@@ -334,7 +348,7 @@ describe('a themed page (issue 14)', () => {
     let flock = '';
     let box = '';
     el.scene.figure!.scene.traverse((o) => {
-      if (o instanceof InstancedMesh) flock = `#${(o.material as MeshBasicMaterial).color.getHexString()}`;
+      if (o instanceof Mesh && o.name === 'flock') flock = `#${(o.material as MeshBasicMaterial).color.getHexString()}`;
       // The box is the one line drawn at the back (z = −5, its render order).
       if (o instanceof Polyline && o.renderOrder === -5) box = `#${o.material.color.getHexString()}`;
     });

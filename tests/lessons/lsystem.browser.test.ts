@@ -2,6 +2,8 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { userEvent } from 'vitest/browser';
 import '../../lessons/lsystem/lsystem.ts';
 import type { AnimaLsystem } from '../../lessons/lsystem/lsystem.ts';
+import { LineSegments } from 'three';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { Figure3D } from '../../src/render/figure-3d.ts';
 import type { DrawJob, JobMessage, JobReply } from '../../lessons/lsystem/lsystem-job.ts';
 import type { Port } from '../../src/ui/worker-port.ts';
@@ -267,6 +269,28 @@ describe('presets and views', () => {
     await settle(el);
     expect(el.scene.figure).not.toBeInstanceOf(Figure3D);
     expect(inkedPixels(figureCanvas(el)).inked).toBeGreaterThan(1000);
+  });
+
+  it('draws up to 4,000 segments in fat lines, multisampled, and more in hairlines without multisampling (software WebGL pays per instance and per sample)', async () => {
+    const multisampled = (el: AnimaLsystem) => (figureCanvas(el).getContext('webgl2') as WebGL2RenderingContext).getContextAttributes()!.antialias;
+    const drawn = (el: AnimaLsystem) => el.scene.figure!.scene.children.filter((o) => typeof o.userData.offset === 'number');
+    const el = await lesson({ grammar: 'axiom: F\nF -> FF', steps: '11', shown: '11' });
+    await untilDerived(el);
+    expect(el.geometry!.segmentCount).toBe(2048);
+    expect(drawn(el).map((o) => o instanceof LineSegments2)).toEqual([true]);
+    expect(multisampled(el)).toBe(true);
+    el.steps = 12;
+    el.shown = 12;
+    await untilDerived(el);
+    expect(el.geometry!.segmentCount).toBe(4096);
+    expect(drawn(el).every((o) => o instanceof LineSegments && !(o instanceof LineSegments2))).toBe(true);
+    expect(multisampled(el)).toBe(false);
+    expect(inkedPixels(figureCanvas(el)).inked).toBeGreaterThan(100);
+    el.shown = 11;
+    await untilDerived(el);
+    expect(drawn(el).map((o) => o instanceof LineSegments2)).toEqual([true]);
+    expect(multisampled(el)).toBe(true);
+    expect(inkedPixels(figureCanvas(el)).inked).toBeGreaterThan(100);
   });
 
   it('keeps the state in attributes for embedding', async () => {

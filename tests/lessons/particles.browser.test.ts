@@ -47,6 +47,8 @@ describe('the particles lesson renders', () => {
     await settle(el);
     expect(el.system!.count).toBe(100_000);
     expect(el.system!.dropped).toBeGreaterThan(0);
+    // Soft dots by the hundred thousand: drawn without multisampling (four times cheaper on software WebGL).
+    expect((figureCanvas(el).getContext('webgl2') as WebGL2RenderingContext).getContextAttributes()!.antialias).toBe(false);
     expect($(el, '.readout').textContent).toMatch(/100,000 of 100,000/);
     expect($(el, '.warn').textContent).toMatch(/births refused/);
   });

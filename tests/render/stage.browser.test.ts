@@ -41,7 +41,30 @@ async function figureAt(top: number): Promise<Figure2D> {
   return figure;
 }
 
+/** Whether the figure's own WebGL context was made multisampled. */
+function multisampled(canvas: HTMLCanvasElement): boolean | undefined {
+  return (canvas.getContext('webgl2') as WebGL2RenderingContext | null)?.getContextAttributes()?.antialias;
+}
+
 describe('the stage', () => {
+  it('gives a figure a multisampled context unless it asks for none (dense drawings: four times cheaper on software WebGL)', async () => {
+    const plain = await figureAt(0);
+    const host = document.createElement('div');
+    Object.assign(host.style, { position: 'absolute', top: '210px', left: '0', width: '300px', height: '200px' });
+    document.body.append(host);
+    const dense = new Figure2D({ label: 'dense', bounds: [0, 0, 1, 1], multisample: false });
+    figures.push(dense);
+    host.append(dense.element);
+    dense.scene.add(new Polyline({ color: '#000', width: 4 }).setPoints([[0, 0], [1, 1]]));
+    for (let i = 0; i < 3; i++) await frame();
+    const stage = Stage.for(document);
+    expect([stage.isDirect(plain), stage.isDirect(dense)]).toEqual([true, true]);
+    expect(multisampled(plain.canvas)).toBe(true);
+    expect(multisampled(dense.canvas)).toBe(false);
+    dense.renderNow();
+    expect(inkedPixelsOf(dense.canvas).inked).toBeGreaterThan(300);
+  });
+
   it('renders on demand: nothing is drawn while nothing changes', async () => {
     const stage = Stage.for(document);
     await figureAt(0);
