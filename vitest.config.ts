@@ -47,9 +47,9 @@ export default mergeConfig(
           test: { name: 'browser-bench', include: ['tests/bench/**/*.browser-bench.ts'], ...browserTest, testTimeout: 300_000 },
         },
         {
-          // The responsiveness check of issue 21 (npm run check:responsive): no main-thread task over
-          // 200 ms in the heavy scenes. Asserted, but not in npm test: on this 2-core machine with
-          // software WebGL boids, particles and the L-system still have multi-second tasks.
+          // The responsiveness check of issue 21: no main-thread task over 200 ms in the heavy scenes.
+          // npm test runs it last, in a run of its own (npm run check:responsive runs only it): with
+          // software WebGL a frame's drawing is a main-thread task, which other tests beside it lengthen.
           extends: true,
           test: { name: 'responsive', include: ['tests/perf/**/*.perf.ts'], ...browserTest, testTimeout: 300_000 },
         },
