@@ -111,11 +111,20 @@ import { createRandom } from '../../src/math/shared/random.ts';
 const TARGET = 4096;
 const few = { time: 0, iterations: 6, warmupIterations: 1 };
 
+/** Steps a grid `generations` forward in as few calls as its per-call limit allows (a big world refuses thousands in one call). */
+function stepGrid(grid: Life, generations: number): void {
+  for (let left = generations; left > 0; ) {
+    const n = Math.min(left, grid.maxGenerationsPerStep);
+    grid.step(n);
+    left -= n;
+  }
+}
+
 /** Both engines to `target` generations from the same cells; throws unless they agree. */
 function agreeing(cells: [number, number][], size: number, at: [number, number], target: number): void {
   const grid = new Life(size, size, { topology: 'bounded' });
   for (const [x, y] of cells) grid.set(x + at[0], y + at[1]);
-  grid.step(target);
+  stepGrid(grid, target);
   const plane = new HashLife();
   for (const [x, y] of cells) plane.set(x, y);
   plane.step(target);
@@ -145,7 +154,7 @@ describe(`a Gosper glider gun to generation ${TARGET} (gliders fly 1024 cells)`,
   bench('bit-parallel Life (2048 × 2048 bounded)', () => {
     const grid = new Life(2048, 2048, { topology: 'bounded' });
     for (const [x, y] of gunCells) grid.set(x + 8, y + 8);
-    grid.step(TARGET);
+    stepGrid(grid, TARGET);
   }, few);
 });
 
@@ -158,7 +167,7 @@ describe(`a block-laying switch engine (10-cell seed) to generation ${TARGET}`, 
   bench('bit-parallel Life (2048 × 2048 bounded)', () => {
     const grid = new Life(2048, 2048, { topology: 'bounded' });
     for (const [x, y] of engineCells) grid.set(x + 1024, y + 1024);
-    grid.step(TARGET);
+    stepGrid(grid, TARGET);
   }, few);
 });
 
@@ -171,6 +180,6 @@ describe('a 256 × 256 random soup (35 %) to generation 256', () => {
   bench('bit-parallel Life (1024 × 1024 bounded)', () => {
     const grid = new Life(1024, 1024, { topology: 'bounded' });
     for (const [x, y] of soupCells) grid.set(x + 384, y + 384);
-    grid.step(256);
+    stepGrid(grid, 256);
   }, few);
 });
