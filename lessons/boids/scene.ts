@@ -37,6 +37,8 @@ export { urgeColors } from './colors.ts';
 /** What the scene reads from the element. */
 export interface BoidsView extends FigureHost {
   readonly view: View;
+  /** Boids asked for (the flock's size once the worker has it). */
+  readonly count: number;
   /** The figure's colours in the page's theme (a new object when the theme changed). */
   readonly colors: BoidColors;
   readonly flock: FlockView | null;
@@ -58,12 +60,21 @@ export interface BoidsView extends FigureHost {
 
 type Parts = ReturnType<BoidsScene['createParts']>;
 
+/**
+ * Above this many boids the figure is made without multisampling: on software WebGL it roughly
+ * halves a dense flock's frame (10,000 cones in 3D: 280 → 160 ms), and boids that small gain
+ * little from smooth edges.
+ */
+export const DENSE_FLOCK = 2000;
+
 export class BoidsScene extends FigureController<Figure2D | Figure3D> {
   /** The view and box the figure was made for (a new view or box needs a new figure). */
   private view: View | null = null;
   private box = '';
   /** The colours the figure was built with (a new theme builds it anew). */
   private colors: BoidColors | null = null;
+  /** Whether the figure was made for a dense flock (no multisampling). */
+  private dense = false;
   private handles: HandleLayer | null = null;
   private parts: Parts | null = null;
   private boids: BoidMesh | null = null;
@@ -80,7 +91,7 @@ export class BoidsScene extends FigureController<Figure2D | Figure3D> {
   }
 
   override hostUpdated(): void {
-    if (this.figure && (this.view !== this.host.view || this.box !== this.host.size.join() || this.colors !== this.host.colors)) this.hostDisconnected();
+    if (this.figure && (this.view !== this.host.view || this.box !== this.host.size.join() || this.colors !== this.host.colors || this.dense !== this.host.count > DENSE_FLOCK)) this.hostDisconnected();
     super.hostUpdated();
   }
 
@@ -134,14 +145,17 @@ export class BoidsScene extends FigureController<Figure2D | Figure3D> {
     const size = this.host.size;
     const label = `Flock of boids (${view === '2d' ? 'seen from above' : 'in 3D'}); click to place obstacles or the goal, or to select a boid`;
     const distance = 96 * (size[0]! / 60);
+    this.dense = this.host.count > DENSE_FLOCK;
+    const multisample = !this.dense;
     return view === '2d'
       ? new Figure2D({
           label,
           bounds: [-size[0]! / 2, -size[1]! / 2, size[0]! / 2, size[1]! / 2],
           // The bottom margin keeps the world's lower-right corner clear of the view buttons (28 px, 6 px from the edge).
           padding: { top: 8, right: 8, left: 8, bottom: 40 },
+          multisample,
         })
-      : new Figure3D({ label, position: [0, distance / 3, distance], target: [0, 0, 0] });
+      : new Figure3D({ label, position: [0, distance / 3, distance], target: [0, 0, 0], multisample });
   }
 
   protected setUp(figure: Figure2D | Figure3D): void {

@@ -30,9 +30,9 @@ describe('boid shapes in world coordinates (what the worker uploads)', () => {
     expect(vertex(out, 0, 0, 9)).toEqual([Math.fround(1.9), 1, 0]);
   });
 
-  it('3D: the cone’s tip is 0.8·size ahead along the velocity, its base a regular hexagon of radius 0.45·size square to it, every face facing out', () => {
+  it('3D: the arrowhead’s tip is 0.8·size ahead along the velocity, its base an equilateral triangle of circumradius 0.45·size square to it, every face facing out', () => {
     const floats = boidFloats(3);
-    expect(floats).toBe(8 * 3);
+    expect(floats).toBe(5 * 3);
     const velocities: V[] = [[0.3, -1.2, 0.7], [0, 0, -2], [-1, 0.2, 0]];
     const positions: V[] = [[1, 2, 3], [-4, 0, 0.5], [0, 0, 0]];
     const size = 0.9;
@@ -47,16 +47,16 @@ describe('boid shapes in world coordinates (what the worker uploads)', () => {
         expect(tip[c]).toBeCloseTo(p[c]! + 0.8 * size * f[c]!, 5);
         expect(base[c]).toBeCloseTo(p[c]! - 0.8 * size * f[c]!, 5);
       }
-      for (let k = 0; k < 6; k++) {
+      for (let k = 0; k < 3; k++) {
         const rim = sub(vertex(out, i, 2 + k, floats), base);
         expect(norm(rim)).toBeCloseTo(0.45 * size, 5);
         expect(dot(rim, f)).toBeCloseTo(0, 5);
-        const next = sub(vertex(out, i, 2 + ((k + 1) % 6), floats), base);
-        expect(Math.acos(dot(rim, next) / (norm(rim) * norm(next)))).toBeCloseTo(Math.PI / 3, 4);
+        const next = sub(vertex(out, i, 2 + ((k + 1) % 3), floats), base);
+        expect(Math.acos(dot(rim, next) / (norm(rim) * norm(next)))).toBeCloseTo((2 * Math.PI) / 3, 4);
       }
       // Each triangle's normal (counter-clockwise) points away from the cone's centre, p.
       const t = BOID_3D.triangles;
-      expect(t).toHaveLength(12 * 3);
+      expect(t).toHaveLength(6 * 3);
       for (let j = 0; j < t.length; j += 3) {
         const [a, b, c] = [vertex(out, i, t[j]!, floats), vertex(out, i, t[j + 1]!, floats), vertex(out, i, t[j + 2]!, floats)];
         const n = cross(sub(b, a), sub(c, a));

@@ -65,6 +65,21 @@ describe('the boids lesson renders', () => {
     expect(pixels.colours).toBeGreaterThan(4);
   });
 
+  it('draws a flock of more than 2,000 without multisampling (software WebGL pays per sample), and a smaller one with it', async () => {
+    const multisampled = (el: AnimaBoids) => (figureCanvas(el).getContext('webgl2') as WebGL2RenderingContext).getContextAttributes()!.antialias;
+    const el = await lesson({ count: '2000' });
+    expect(multisampled(el)).toBe(true);
+    el.count = 2001;
+    await settle(el);
+    expect(multisampled(el)).toBe(false);
+    for (let i = 0; i < 600 && el.scene.boidCount !== 2001; i++) await new Promise((r) => requestAnimationFrame(r));
+    el.scene.figure!.renderNow();
+    expect(inkedPixels(figureCanvas(el)).inked).toBeGreaterThan(figureCanvas(el).width * figureCanvas(el).height * 0.02);
+    el.count = 500;
+    await settle(el);
+    expect(multisampled(el)).toBe(true);
+  });
+
   it('draws a 3D view with the same flock rules', async () => {
     const el = await lesson({ view: '3d', count: '600' });
     expect(el.flock!.dimensions).toBe(3);
