@@ -12,7 +12,7 @@
 
 import {
   BufferAttribute, BufferGeometry, CircleGeometry, InstancedInterleavedBuffer, LineBasicMaterial, LineSegments, InstancedMesh, InterleavedBufferAttribute, MeshBasicMaterial, MeshStandardMaterial,
-  SphereGeometry, Vector4, type Scene, type WebGLRenderer,
+  IcosahedronGeometry, Vector4, type Scene, type WebGLRenderer,
 } from 'three';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
@@ -320,7 +320,10 @@ export class LsystemScene extends FigureController<Figure2D | Figure3D> {
       this.leaves = null;
     }
     if (!this.leaves) {
-      const geometry = this.kind === '3d' ? new SphereGeometry(1, 14, 10) : new CircleGeometry(1, 24);
+      // Twenty faces a leaf, not a fine sphere: software WebGL pays per vertex of every instance,
+      // and the 3D bush's 1,284 leaves as 14 × 10 spheres made a frame take half a second (the
+      // leaves are a few pixels across: the finer sphere showed nothing more).
+      const geometry = this.kind === '3d' ? new IcosahedronGeometry(1, 0) : new CircleGeometry(1, 24);
       const material = this.kind === '3d' ? new MeshStandardMaterial({ color: LEAF, roughness: 0.7 }) : new MeshBasicMaterial({ color: LEAF });
       this.leaves = new InstancedMesh(geometry, material, Math.max(1, n));
       this.leaves.frustumCulled = false;

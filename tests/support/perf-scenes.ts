@@ -219,6 +219,34 @@ export const scenes: PerfScene[] = [
     },
   },
   {
+    name: 'the L-system’s 3D bush turning (1,284 segments and leaves)',
+    minRenders: 3,
+    async start() {
+      const { element } = await mount<AnimaLsystem>('anima-lsystem');
+      element.loadPreset('bush-3d');
+      await until(() => !element.busy && element.geometry?.leafCount === 1284 && element.scene.pending === 0, 'the bush to be drawn');
+      const figure = figureOf(element);
+      // A still figure does not redraw: animate it for the warm-up frames (shaders, first uploads).
+      const warm = figure.animate(() => true);
+      await rendered(figure, 3, 'the bush');
+      warm();
+      let turns = 0;
+      return {
+        element,
+        figure,
+        progress: () => turns,
+        async during(deadline) {
+          // Turn the bush a little every frame, as a reader dragging it round would.
+          figure.animate(() => {
+            figure.scene.rotation.y += 0.03;
+            turns++;
+            return performance.now() < deadline;
+          });
+        },
+      };
+    },
+  },
+  {
     name: 'a 400 × 400 RLE paste into Life',
     minRenders: 1,
     async start() {
