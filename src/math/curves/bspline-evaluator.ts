@@ -388,7 +388,9 @@ function pieceAt(slot: Slot, P: Float64Array, points: readonly Point[], u: numbe
     return basisSum(slot, P, u) ? copyOut(d, out) : undefined;
   }
   if (Number.isNaN(P[coefficients] as number)) buildCoefficients(slot, P);
-  return horner(P, coefficients, slot.order - 1, d, u) ? copyOut(d, out) : undefined;
+  if (horner(P, coefficients, slot.order - 1, d, u)) return copyOut(d, out);
+  // Coefficients of points near ±MAX_VALUE can overflow where the point (a convex combination) does not.
+  return basisSum(slot, P, u) ? copyOut(d, out) : undefined;
 }
 
 /** True when the k control points of P's span are the ones its coefficients were made from. */
@@ -627,7 +629,7 @@ export function evaluateBSplineMany(points: readonly Point[], order: number, kno
     const inverse = P[INVERSE] as number;
     const offset = t - (P[START] as number);
     const u = inverse !== 0 ? offset * inverse : offset / (P[LENGTH] as number);
-    if (!horner(P, at, p, d, u)) {
+    if (!horner(P, at, p, d, u) && !basisSum(slot, P, u)) {
       P[slot.controlsAt] = Number.NaN;
       throw new RangeError('points produce a non-finite curve point');
     }

@@ -30,7 +30,7 @@ function spanByScan(order: number, knots: readonly number[], t: number): number 
   return s;
 }
 
-/** De Boor's algorithm (The NURBS Book A5.? form): the independent oracle. */
+/** De Boor's algorithm (the triangle of convex combinations): the independent oracle. */
 function deBoor(points: readonly (readonly number[])[], order: number, knots: readonly number[], t: number): number[] {
   const p = order - 1;
   const s = spanByScan(order, knots, t);
@@ -46,11 +46,10 @@ function deBoor(points: readonly (readonly number[])[], order: number, knots: re
 }
 
 const uniform = (count: number, start = 0) => Array.from({ length: count }, (_, i) => start + i);
-/** Points with distinct, non-collinear coordinates: p_i = (sin-ish pattern) in d dimensions. */
+/** Points with distinct, non-collinear coordinates (a modular pattern), d per point. */
 function makePoints(n: number, d: number, salt = 0): number[][] {
   return Array.from({ length: n }, (_, i) => Array.from({ length: d }, (_, c) => ((i * 7 + c * 3 + salt) % 11) - 5 + 0.25 * c + 0.125 * i));
 }
-const clone = (pts: readonly (readonly number[])[]) => pts.map((p) => p.slice());
 
 /** Evaluates with the module and checks against de Boor on a fresh copy of the inputs. */
 function check(points: Pts, order: number, knots: number[], t: number, label: string, tolerance = 1e-11): number[] {
@@ -351,6 +350,21 @@ describe('missing, mis-sized and non-finite control points on the fast paths', (
     }
   });
 
+  it('every point of the interval gaining a coordinate at once is named too', () => {
+    for (const { order, d } of cases) {
+      const knots = uniform(m + order);
+      const points = makePoints(m, d, 8);
+      const s = order + 2;
+      const t = s + 0.5;
+      check(points, order, knots, t, `order ${order} d ${d} warm`);
+      check(points, order, knots, t, `order ${order} d ${d} warm again`);
+      for (let j = s - order + 1; j <= s; j++) points[j]!.push(0);
+      const message = new RegExp(`points\\[${s - order + 1}\\] has ${d + 1} coordinates but points\\[0\\] has ${d}`);
+      expect(() => evaluateBSpline(points, order, knots, t), `order ${order} d ${d}`).toThrow(message);
+      expect(() => evaluateBSpline(points, order, knots, t), `order ${order} d ${d}, again`).toThrow(message);
+    }
+  });
+
   it('a coordinate set to NaN or Infinity is named', () => {
     for (const { order, d } of cases) {
       const knots = uniform(m + order);
@@ -522,6 +536,10 @@ describe('knot intervals too narrow for their inverse length', () => {
     { order: 3, knots: [-1, -1, -1, 0, h, 1, 2, 2, 2] },
     { order: 4, knots: [-1, -1, -1, -1, 0, h, 1, 2, 2, 2, 2] },
     { order: 5, knots: [-2, -2, -2, -2, -1, 0, h, 1, 2, 3, 3, 3, 3, 3] },
+    // Whole curves on [0, h] and [0, 2h]: here the curve crosses all of its points within the
+    // narrow interval, so a wrong local parameter shows.
+    ...[2, 3, 4, 5].map((order) => ({ order, knots: [...Array(order).fill(0), ...Array(order).fill(h)] })),
+    ...[2, 3, 4, 5].map((order) => ({ order, knots: [...Array(order).fill(0), h, ...Array(order).fill(2 * h)] })),
   ];
   it('points inside such an interval are where de Boor puts them, on repeated and alternating calls', () => {
     for (const { order, knots } of curves) {
@@ -529,10 +547,13 @@ describe('knot intervals too narrow for their inverse length', () => {
       const points = makePoints(knots.length - order, 2, order);
       for (const f of [0.5, 0.25, 0.75]) {
         const t = h * f;
+        expect(t > 0 && t < h, 'the parameter lies inside the narrow interval').toBe(true);
         for (let k = 0; k < 3; k++) check(points, order, knots, t, `order ${order} at ${f} of the narrow interval, call ${k}`, 1e-9);
         elsewhere();
         check(points, order, knots, t, `order ${order} at ${f}, slow path`, 1e-9);
-        expectClose(Array.from(evaluateBSplineMany(points, order, knots, [t, 0.5, t])), [t, 0.5, t].flatMap((x) => deBoor(points, order, knots, x)), 1e-9, `order ${order} many`);
+        const end = knots[knots.length - 1]!;
+        const other = end > 1 ? 0.5 : end === h ? 0.9 * h : 1.5 * h;
+        expectClose(Array.from(evaluateBSplineMany(points, order, knots, [t, other, t])), [t, other, t].flatMap((x) => deBoor(points, order, knots, x)), 1e-9, `order ${order} many`);
       }
     }
   });
@@ -683,6 +704,19 @@ describe('coordinates near the largest double', () => {
     }
     for (let i = 0; i < result.length; i++) expect(Number.isFinite(result[i]), `${label}: coordinate ${i} is ${result[i]}`).toBe(true);
   }
+  it('the same call gives the same finite point every time, and bsplinePoints agrees', () => {
+    // Order 2 through ±1e308: the point at t = 1.5 is the midpoint 0. The cached coefficients
+    // (q1 − q0 = 2e308) overflow, and once alternated between 0 and an error on identical calls.
+    const points = [[-1e308], [1e308], [-1e308], [1e308]];
+    const knots = [0, 1, 2, 3, 4, 5];
+    for (let k = 0; k < 4; k++) expect(evaluateBSpline(points, 2, knots, 1.5), `call ${k}`).toEqual([0]);
+    expect(Array.from(evaluateBSplineMany(points, 2, knots, [1.5, 2.5]))).toEqual([0, 0]);
+    const five = [[1e308, -1e308], [-1e308, 1e308], [1e308, -1e308], [-1e308, 1e308], [1e308, -1e308], [-1e308, 1e308]];
+    const k5 = uniform(11);
+    for (let k = 0; k < 3; k++) expectClose(evaluateBSpline(five, 5, k5, 5.5), deBoor(five, 5, k5, 5.5), 1e296, `order 5 call ${k}`);
+    expectClose(Array.from(evaluateBSplineMany(five, 5, k5, [5.5])), deBoor(five, 5, k5, 5.5), 1e296, 'order 5 many');
+  });
+
   it('single points and many points are finite or refused with the reason', () => {
     for (const order of [2, 3, 4, 5]) {
       const knots = uniform(huge.length + order);
@@ -700,4 +734,3 @@ describe('coordinates near the largest double', () => {
   });
 });
 
-void clone;
