@@ -27,11 +27,6 @@ export class BoidMesh {
     return this.drawn;
   }
 
-  /** The mesh the flock is drawn with (tests), or null before the first snapshot. */
-  get object(): Mesh | null {
-    return this.mesh;
-  }
-
   /** Draws `count` boids whose world-space vertices are `vertices` (`boid-shape.ts`; none without them). */
   show(vertices: Float32Array | null, count: number, dimensions: 2 | 3): void {
     if (!vertices || count === 0) {
